@@ -14,8 +14,12 @@ struct Outcome {
 }
 
 fn outcome(scenario: &str, preset: &str, seed: u64) -> Outcome {
+    outcome_with(scenario, preset, seed, PipelineConfig::default())
+}
+
+fn outcome_with(scenario: &str, preset: &str, seed: u64, config: PipelineConfig) -> Outcome {
     let walk = simulate(&SimConfig::named(scenario, preset, seed).unwrap()).unwrap();
-    let mut pipeline = Pipeline::new(PipelineConfig::default()).unwrap();
+    let mut pipeline = Pipeline::new(config).unwrap();
     let mut track = Vec::new();
     for s in &walk.samples {
         let sample = ImuSample::new(s.t_s, s.gyro_rad_s, s.accel_m_s2);
@@ -130,4 +134,34 @@ fn tactical_uncorrected_closure_within_1_percent() {
         eprintln!("{scenario} tactical: mean {mean:.2} %");
         assert!(mean <= 1.0, "{scenario}: mean closure {mean:.2} %");
     }
+}
+
+/// The 9-state filter has no gyro-bias states. The nIMU's horizontal gyro bias drifts by
+/// 0.1–0.3 °/s after the alignment; with the default tilt noise (1e-4 rad/√s, right for the
+/// calibrated sensors of the shared recordings) the filter believes a tilt that is 3–7° off,
+/// and its stance updates stretch every step through the yaw–tilt and yaw–position
+/// correlations (docs/reproduction.md, "Positions"). A tilt noise that covers the bias
+/// (1e-3 rad/√s ≈ 0.05 °/s over a stride) gives the steps their true length.
+#[test]
+fn nimu_steps_need_a_tilt_noise_that_covers_the_horizontal_bias() {
+    let length_ratio = |tilt_random_walk_rad_rt_s: f64| {
+        let mut config = PipelineConfig::default();
+        config.pdr.filter.tilt_random_walk_rad_rt_s = tilt_random_walk_rad_rt_s;
+        let o = outcome_with("loop1800", "nimu", 1, config);
+        let track: f64 = o.track.iter().map(|p| p.step_m).sum();
+        track / o.walk.summary.distance_m
+    };
+    let (default, covered) = thread::scope(|s| {
+        let default = s.spawn(|| length_ratio(1e-4));
+        let covered = s.spawn(|| length_ratio(1e-3));
+        (default.join().unwrap(), covered.join().unwrap())
+    });
+    eprintln!(
+        "loop1800 nimu seed 1: track / true length {default:.4} (tilt noise 1e-4), {covered:.4} (1e-3)"
+    );
+    assert!(
+        default > 1.10,
+        "the default's stretch changed: {default:.4}"
+    );
+    assert!((covered - 1.0).abs() < 0.01, "{covered:.4}");
 }

@@ -20,6 +20,7 @@ fn apply(c: &mut PdrConfig, name: &str, v: f64) {
         "window" => c.detector.window_s = v,
         "vrw" => c.filter.velocity_random_walk_m_s_rt_s = v,
         "arw" => c.filter.angle_random_walk_rad_rt_s = v,
+        "tilt_rw" => c.filter.tilt_random_walk_rad_rt_s = v,
         "zupt" => c.filter.zupt_velocity_std_m_s = v,
         "min_stance" => c.footfall.min_stance_s = v,
         "merge" => c.footfall.merge_gap_s = v,

@@ -249,8 +249,18 @@ impl Default for GravityModel {
 pub struct FilterConfig {
     /// Accelerometer white-noise density, i.e. velocity random walk \[m/s/√s].
     pub velocity_random_walk_m_s_rt_s: f64,
-    /// Gyro white-noise density, i.e. angle random walk \[rad/√s].
+    /// Gyro white-noise density, i.e. angle random walk \[rad/√s]: the process noise of the
+    /// yaw (vertical) component of the attitude error.
     pub angle_random_walk_rad_rt_s: f64,
+    /// Process noise density of the roll and pitch (horizontal) components of the attitude
+    /// error \[rad/√s]. The 9-state filter has no gyro-bias states, so for a gyro whose
+    /// horizontal bias drifts after the alignment this must cover that bias (about
+    /// b·√T_stride: 1e-3 for 0.05 °/s, 3e-3 for 0.2 °/s). Too small, the filter trusts a tilt
+    /// that is degrees off, and its stance updates move the position by up to a metre a step
+    /// through the yaw–tilt and yaw–position correlations (steps come out too long). The
+    /// default equals the yaw's 1e-4, right for the calibrated sensors of the shared
+    /// recordings (larger values cost the OpenShoe loop: 0.14 m closure at 1e-4, 0.34 m at 1e-3).
+    pub tilt_random_walk_rad_rt_s: f64,
     /// Standard deviation of each axis of the zero-velocity pseudo-measurement \[m/s].
     pub zupt_velocity_std_m_s: f64,
     /// Initial position uncertainty per axis \[m].
@@ -274,6 +284,10 @@ impl FilterConfig {
             self.angle_random_walk_rad_rt_s,
             "filter.angle_random_walk_rad_rt_s",
         )?;
+        positive(
+            self.tilt_random_walk_rad_rt_s,
+            "filter.tilt_random_walk_rad_rt_s",
+        )?;
         positive(self.zupt_velocity_std_m_s, "filter.zupt_velocity_std_m_s")?;
         positive(self.initial_position_std_m, "filter.initial_position_std_m")?;
         positive(
@@ -290,6 +304,7 @@ impl Default for FilterConfig {
         Self {
             velocity_random_walk_m_s_rt_s: 0.03,
             angle_random_walk_rad_rt_s: 1e-4,
+            tilt_random_walk_rad_rt_s: 1e-4,
             zupt_velocity_std_m_s: 0.01,
             initial_position_std_m: 1e-5,
             initial_velocity_std_m_s: 1e-5,

@@ -225,6 +225,20 @@ impl ErrorCovariance {
     /// s = f_n dt (two multiplications per element instead of three), and the symmetric
     /// blocks A' and D' are computed on their upper triangles only.
     pub fn propagate(&mut self, dt_s: f64, f_n: &Vector3<f64>, q_accel: f64, q_gyro: f64) {
+        self.propagate_split(dt_s, f_n, q_accel, q_gyro, q_gyro);
+    }
+
+    /// [`propagate`](Self::propagate) with separate rate noise densities for the horizontal
+    /// (roll, pitch: `q_tilt`) and the vertical (yaw: `q_yaw`) components of the attitude
+    /// error, both \[rad²/s].
+    pub fn propagate_split(
+        &mut self,
+        dt_s: f64,
+        f_n: &Vector3<f64>,
+        q_accel: f64,
+        q_tilt: f64,
+        q_yaw: f64,
+    ) {
         let dt = dt_s;
         let s = [f_n.x * dt, f_n.y * dt, f_n.z * dt];
         let Self {
@@ -278,7 +292,9 @@ impl ErrorCovariance {
             row[i] += qa * dt / 2.0;
         }
         self.vv.add_diagonal(qa);
-        self.aa.add_diagonal(q_gyro * dt);
+        self.aa.0[0] += q_tilt * dt;
+        self.aa.0[3] += q_tilt * dt;
+        self.aa.0[5] += q_yaw * dt;
     }
 
     /// The zero-velocity update for an estimated velocity `velocity_m_s` and a measurement

@@ -153,6 +153,7 @@ pub struct Pdr<const N: usize = DEFAULT_WINDOW_CAPACITY> {
     g_m_s2: f64,
     q_accel: f64,
     q_gyro: f64,
+    q_tilt: f64,
     r_zupt: f64,
     window: SampleWindow<N>,
     last_input: Option<ImuSample>,
@@ -188,6 +189,7 @@ impl<const N: usize> Pdr<N> {
             g_m_s2: config.gravity.g_m_s2(),
             q_accel: f.velocity_random_walk_m_s_rt_s * f.velocity_random_walk_m_s_rt_s,
             q_gyro: f.angle_random_walk_rad_rt_s * f.angle_random_walk_rad_rt_s,
+            q_tilt: f.tilt_random_walk_rad_rt_s * f.tilt_random_walk_rad_rt_s,
             r_zupt: f.zupt_velocity_std_m_s * f.zupt_velocity_std_m_s,
             window: SampleWindow::new(config.detector.window_s),
             last_input: None,
@@ -457,10 +459,11 @@ impl<const N: usize> Pdr<N> {
             &Vector3::from(sample.gyro_rad_s),
             &Vector3::from(sample.accel_m_s2),
         );
-        cov.propagate(
+        cov.propagate_split(
             step.dt_s,
             &step.specific_force_n_m_s2,
             self.q_accel,
+            self.q_tilt,
             self.q_gyro,
         );
         // A detector stance at a speed no resting foot has is a mid-swing lull, unless it

@@ -228,6 +228,12 @@ fn configuration_errors_name_the_field() {
         Err(ConfigError::NotPositive("filter.zupt_velocity_std_m_s"))
     );
     let mut c = ok;
+    c.filter.tilt_random_walk_rad_rt_s = -1e-3;
+    assert_eq!(
+        c.validate(),
+        Err(ConfigError::NotPositive("filter.tilt_random_walk_rad_rt_s"))
+    );
+    let mut c = ok;
     c.large_gap_s = 0.0;
     assert_eq!(c.validate(), Err(ConfigError::NotPositive("large_gap_s")));
     assert!(

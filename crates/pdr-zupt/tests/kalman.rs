@@ -68,6 +68,30 @@ fn propagation_matches_the_dense_product() {
     }
 }
 
+/// Roll and pitch get their own rate noise (`FilterConfig::tilt_random_walk_rad_rt_s`), the
+/// yaw keeps the gyro's: Q's attitude block is diag(q_tilt, q_tilt, q_yaw) dt.
+#[test]
+fn propagation_with_separate_tilt_noise_matches_the_dense_product() {
+    for seed in 0..20 {
+        let p0 = spd(&seeded(100 + seed), 1e-3) * 0.01;
+        let f = Vector3::new(-2.1, 0.7, 9.8) * (1.0 + seed as f64 * 0.05);
+        let (dt, qa, q_tilt, q_yaw) = (0.004 + 0.0005 * seed as f64, 9e-4, 1e-6, 1e-8);
+        let phi = dense_phi(dt, &f);
+        let mut q = dense_q(dt, qa, q_yaw);
+        q[(6, 6)] = q_tilt * dt;
+        q[(7, 7)] = q_tilt * dt;
+        let reference = phi * p0 * phi.transpose() + q;
+        let mut p = ErrorCovariance::from_dense(&p0);
+        p.propagate_split(dt, &f, qa, q_tilt, q_yaw);
+        let got = p.to_dense();
+        assert!(
+            (got - reference).abs().max() < 1e-15,
+            "seed {seed}: {}",
+            (got - reference).abs().max()
+        );
+    }
+}
+
 #[test]
 fn zupt_update_matches_the_dense_kalman_update() {
     let mut h = SMatrix::<f64, 3, 9>::zeros();
