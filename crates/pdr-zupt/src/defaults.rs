@@ -16,7 +16,8 @@
 //! | `alignment.stillness_time_constant_s` | 0.5 s | sway averages out, a turn does not |
 //! | `alignment.bias_time_constant_s` | 2 s | the bias at the end of the standing, not its average (table 2) |
 //! | `filter.velocity_random_walk_m_s_rt_s` | 0.03 m/s/√s | OpenShoe's 0.5 m/s² per sample at 250 Hz as a density |
-//! | `filter.angle_random_walk_rad_rt_s` | 1e-4 rad/√s | table 4: larger values let the updates turn the heading |
+//! | `filter.angle_random_walk_rad_rt_s` | 1e-4 rad/√s | yaw only; table 4: larger values let the updates turn the heading |
+//! | `filter.tilt_random_walk_rad_rt_s` | 1e-4 rad/√s | the recordings' sensors are calibrated; larger values cost the OpenShoe loop (0.34 m at 1e-3, limit 0.3 m) and the stairs' climb (2.57 m at 1e-3, about 3 m walked) (table 4b); a gyro whose horizontal bias drifts after the alignment, e.g. the simulated nIMU, needs 1e-3 (docs/reproduction.md, "Positions") |
 //! | `filter.zupt_velocity_std_m_s` | 0.01 m/s | OpenShoe's; flat from 0.003 to 0.03 |
 //! | `footfall.min_stance_s` | 0.05 s | a running stance is 0.15 s or more |
 //! | `footfall.merge_gap_s` | 0.2 s | no real swing is that short; splits of one stance are (table 5) |
@@ -39,10 +40,10 @@
 //! With the defaults:
 //!
 //! ```text
-//! short    0.014 m / 16 footfalls, 22.7 m path, end height +0.69 m
-//! long     0.074 m / 37 footfalls, 56.6 m path, end height −0.13 m
-//! openshoe 0.168 m / 47 footfalls, 77 m path,   end height −0.23 m
-//! straight −1.69 % of 18.6 m / 13 footfalls
+//! short    0.008 m / 16 footfalls, 22.7 m path, end height +0.69 m
+//! long     0.083 m / 37 footfalls, 56.9 m path, end height −0.12 m
+//! openshoe 0.144 m / 47 footfalls, 77.2 m path, end height −0.23 m
+//! straight −1.65 % of 18.6 m / 13 footfalls
 //! stairs   +3.26 m / 35 footfalls
 //! spiral   +5.90 m / 33 footfalls
 //! ```
@@ -55,14 +56,14 @@
 //!
 //! ```text
 //! γ      short          long           openshoe       straight  stairs  spiral
-//! 2e4    0.010 m / 13   6.984 m / 10   0.615 m / 44   −1.85 %   +3.10   +6.11
-//! 3e4    0.009 m / 16   0.189 m / 27   0.374 m / 46   −1.85 %   +3.15   +6.09
-//! 5e4    0.016 m / 16   0.073 m / 37   0.137 m / 47   −1.71 %   +3.21   +6.06
-//! 7e4    0.014 m / 16   0.074 m / 37   0.168 m / 47   −1.69 %   +3.26   +5.90   ← default
-//! 1e5    0.015 m / 16   0.131 m / 37   0.192 m / 47   −1.67 %   +3.31   +5.82
-//! 1.4e5  0.012 m / 16   0.133 m / 37   0.204 m / 47   −1.67 %   +3.36   +5.78
-//! 2e5    0.003 m / 16   0.150 m / 37   0.215 m / 47   −1.66 %   +3.50   +5.62
-//! 4e5    0.016 m / 16   0.203 m / 37   0.234 m / 47   −1.68 %   +3.70   +3.84
+//! 2e4    0.017 m / 13   7.079 m / 10   0.606 m / 44   −1.82 %   +3.10   +6.11
+//! 3e4    0.009 m / 16   0.196 m / 27   0.363 m / 46   −1.81 %   +3.15   +6.09
+//! 5e4    0.020 m / 16   0.084 m / 37   0.183 m / 47   −1.67 %   +3.21   +6.06
+//! 7e4    0.008 m / 16   0.083 m / 37   0.144 m / 47   −1.65 %   +3.26   +5.90   ← default
+//! 1e5    0.008 m / 16   0.128 m / 37   0.176 m / 47   −1.63 %   +3.31   +5.82
+//! 1.4e5  0.006 m / 16   0.129 m / 37   0.188 m / 47   −1.63 %   +3.36   +5.78
+//! 2e5    0.010 m / 16   0.146 m / 37   0.199 m / 47   −1.63 %   +3.50   +5.62
+//! 4e5    0.023 m / 16   0.199 m / 37   0.248 m / 47   −1.65 %   +3.70   +3.85
 //! ```
 //!
 //! Below 5e4 the NGIMU walker's stances (the foot rocks: the statistic rarely drops below
@@ -82,17 +83,17 @@
 //!
 //! ```text
 //! τ_bias  short    long     openshoe  straight
-//! 1 s     0.056    0.425    0.246     −1.58 %
-//! 1.5 s   0.030    0.177    0.118     −1.62 %
-//! 2 s     0.014    0.074    0.168     −1.69 %   ← default
-//! 3 s     0.012    0.068    0.280     −1.78 %
-//! 5 s     0.038    0.128    0.280     −1.89 %
-//! 30 s    0.073    0.180    0.280     −1.95 %   (plain mean; OpenShoe stands only 2.9 s)
-//! none    0.022    0.214    0.288     −4.17 %   (no bias removed, as OpenShoe does)
+//! 1 s     0.051    0.435    0.262     −1.54 %
+//! 1.5 s   0.025    0.187    0.115     −1.58 %
+//! 2 s     0.008    0.083    0.144     −1.65 %   ← default
+//! 3 s     0.015    0.060    0.272     −1.75 %
+//! 5 s     0.043    0.117    0.272     −1.85 %
+//! 30 s    0.078    0.168    0.272     −1.91 %   (plain mean; OpenShoe stands only 2.9 s)
+//! none    0.024    0.203    0.286     −4.13 %   (no bias removed, as OpenShoe does)
 //! ```
 //!
 //! Below 1.5 s the estimate is noisy; the plain mean fails the short walk; no bias fails the
-//! straight line (the x-IMU's heading bias is 0.23 °/s). This is the least certain of the
+//! straight line (the x-IMU's heading bias is 0.25 °/s). This is the least certain of the
 //! defaults: three sensors and one recording each at 2–14 s of standing.
 //!
 //! ## 3. End of the standing
@@ -105,29 +106,53 @@
 //!
 //! ```text
 //! limit     short    long     openshoe  straight
-//! 0.5 °/s   0.011    0.441    0.287     −2.11 %   (sway ends the long walk's standing)
-//! 1 °/s     0.014    0.074    0.168     −1.69 %   ← default
-//! 2 °/s     0.146    0.435    0.308     −0.05 %
-//! none      1.035    0.642    0.308     +7.54 %
+//! 0.5 °/s   0.009    0.429    0.530     −2.07 %   (sway ends the long walk's and OpenShoe's standings)
+//! 1 °/s     0.008    0.083    0.144     −1.65 %   ← default
+//! 2 °/s     0.151    0.444    0.315     −0.01 %
+//! none      1.039    0.651    0.315     +7.58 %
 //! ```
 //!
 //! ## 4. Filter noises
 //!
 //! ```text
 //! ARW [rad/√s]  short   long    openshoe  straight    VRW [m/s/√s]  short   long    openshoe  straight
-//! 3e-5          0.015   0.071   0.104     −1.69 %     0.01          0.020   0.092   0.336     −2.02 %
-//! 1e-4          0.014   0.074   0.168     −1.69 %     0.03          0.014   0.074   0.168     −1.69 %
-//! 3e-4          0.011   0.099   0.426     −1.65 %     0.1           0.004   0.082   0.279     −1.59 %
-//! 1e-3          0.013   0.126   1.074     −1.61 %
+//! 3e-5          0.008   0.079   0.131     −1.65 %     0.01          0.013   0.102   0.328     −1.98 %
+//! 1e-4          0.008   0.083   0.144     −1.65 %     0.03          0.008   0.083   0.144     −1.65 %
+//! 3e-4          0.010   0.114   0.331     −1.67 %     0.1           0.003   0.090   0.277     −1.55 %
+//! 1e-3          0.025   0.425   1.775     −1.95 %
 //! ```
 //!
-//! A large angle random walk lets the zero-velocity updates turn the heading through the weak
-//! coupling of yaw to velocity during the swing; on the OpenShoe loop that does more harm
-//! than good. 1e-4 rad/√s (0.34 °/√h) is lower than the sensors' true noise: it is a tuning
-//! of how far the filter may re-attribute velocity errors to attitude, not a sensor model;
-//! 3e-5 does better still on the OpenShoe loop (0.104 m) but leaves the filter almost no
-//! say over the attitude, so the middle of the plateau is kept. The measurement noise
-//! (0.003–0.03 m/s) and the window (0–0.06 s) change the closures by at most 5 cm.
+//! The angle random walk is the yaw's process noise only (roll and pitch have their own,
+//! below, left at 1e-4 here). A large one lets the zero-velocity updates turn the heading
+//! through the weak coupling of yaw to velocity during the swing; on the OpenShoe loop that
+//! does more harm than good. 1e-4 rad/√s (0.34 °/√h) is lower than the sensors' true noise:
+//! it is a tuning of how far the filter may re-attribute velocity errors to attitude, not a
+//! sensor model; 3e-5 does better still on the OpenShoe loop (0.131 m) but leaves the filter
+//! almost no say over the heading, so the middle of the plateau is kept. The measurement
+//! noise (0.003–0.03 m/s) and the window (0–0.06 s) change the closures by at most 5 cm
+//! (the largest: the OpenShoe loop, 0.196 m at 0.003 m/s).
+//!
+//! The roll and pitch process noise, `tilt_rw` (table 4b; end heights of the three loops
+//! \[m] on the right):
+//!
+//! ```text
+//! tilt_rw [rad/√s]  short   long    openshoe  straight  stairs  spiral   heights short/long/openshoe
+//! 1e-4              0.008   0.083   0.144     −1.65 %   +3.26   +5.90    +0.69 / −0.12 / −0.23   ← default
+//! 3e-4              0.006   0.078   0.252     −1.60 %   +2.99   +5.74    +0.64 / +0.21 / −0.48
+//! 5e-4              0.006   0.071   0.291     −1.57 %   +2.81   +5.64    +0.59 / +0.42 / −0.56
+//! 1e-3              0.009   0.063   0.343     −1.58 %   +2.57   +5.50    +0.50 / +0.63 / −0.64
+//! 3e-3              0.017   0.059   0.377     −1.65 %   +2.31   +5.31    +0.42 / +0.77 / −0.82
+//! ```
+//!
+//! The recordings' sensors are calibrated and their horizontal gyro biases stay where the
+//! alignment put them, so a larger tilt noise only lets the stance updates trade velocity
+//! errors for tilt: the long NGIMU loop closes a little better (0.083 → 0.059 m), but the
+//! OpenShoe loop fails its 0.3 m from 1e-3 on (0.291 m already at 5e-4), the stairs' climb
+//! shrinks from 3.26 to 2.57 m at 1e-3 (about 3 m walked) and the spiral's from 5.90 to
+//! 5.50 m (about 5.8 m), and every loop's end height moves away from its start. A gyro whose
+//! horizontal bias drifts after the alignment needs the opposite: the simulated nIMU
+//! (0.1–0.3 °/s of drift) needs 1e-3, with which loop1800 seed 1 measures 0.9994 of its
+//! length against 1.1476 at 1e-4 (docs/reproduction.md, "Positions").
 //!
 //! ## 5. Footfall merging
 //!
@@ -151,15 +176,15 @@
 //! and 16–28 m from it (truth: 1.5 m). With the gate
 //! (stance used only at an INS speed ≤ 1 m/s, or after 0.1 s of stance) the same walks give
 //! the right path length (1002 m for 1000 m) and every footfall but the walk start, and the
-//! real recordings are unchanged except the OpenShoe loop (0.214 m → 0.168 m without and
+//! real recordings are unchanged except the OpenShoe loop (0.209 m → 0.144 m without and
 //! with). `tests/synthetic.rs` has a walk built to contain such lulls. A gate of 0.5 m/s
 //! starts to refuse real stances after long swings (the long walk loses a footfall).
 //!
 //! ```text
 //! gate      short    long          openshoe
-//! 0.5 m/s   0.014    0.031 / 36    0.206 / 46
-//! 1 m/s     0.014    0.074 / 37    0.168 / 47   ← default
-//! none      0.014    0.074 / 37    0.214 / 47
+//! 0.5 m/s   0.008    0.043 / 36    0.195 / 46
+//! 1 m/s     0.008    0.083 / 37    0.144 / 47   ← default
+//! none      0.008    0.083 / 37    0.209 / 47
 //! ```
 //!
 //! The gate's price: when the INS speed error itself passes 1 m/s (long stretches with no
@@ -171,9 +196,9 @@
 //! With their own tuned defaults (`DetectorConfig::default_for`):
 //!
 //! ```text
-//! ARE, 0.025 s, γ 1e5   0.027 / 16   0.129 / 37   0.202 / 47   −1.66 %   +3.43   +5.32
-//! MV,  0.1 s,   γ 1e3   0.078 / 13   1.859 / 24   0.223 / 37   −1.67 %   +3.12   +17.13
-//! MAG, 0.05 s,  γ 3e3   0.049 / 16   0.711 / 37   0.131 / 47   −1.77 %   +3.28   +5.62
+//! ARE, 0.025 s, γ 1e5   0.023 / 16   0.127 / 37   0.187 / 47   −1.63 %   +3.43   +5.32
+//! MV,  0.1 s,   γ 1e3   0.088 / 13   1.842 / 24   0.216 / 37   −1.63 %   +3.12   +17.12
+//! MAG, 0.05 s,  γ 3e3   0.042 / 16   0.699 / 37   0.116 / 47   −1.73 %   +3.28   +5.62
 //! ```
 //!
 //! The angular-rate energy also meets every figure here, a little behind SHOE (as in Skog et
@@ -185,13 +210,13 @@
 //!
 //! # What disagrees with common sense, and why
 //!
-//! - The short walk ends 0.70 m *above* its start while closing horizontally to 2 cm. Its
+//! - The short walk ends 0.69 m *above* its start while closing horizontally to 1 cm. Its
 //!   height moves between −0.34 and +0.93 m with the alignment settings (tables 2 and 3:
 //!   +0.30 m with no bias, +0.47 m with the plain mean), far more than the horizontal closure
 //!   does. A tilt error fixed in the sensor frame (an accelerometer bias or misalignment the
 //!   9-state filter cannot estimate, which it absorbs as tilt at every stance) projects each
-//!   stride's forward motion into height: 1.8° gives the 4.4 cm per stride seen here. The long
-//!   walk and the OpenShoe loop end within 0.2 m of their start height.
+//!   stride's forward motion into height: 1.7° gives the 4.3 cm per stride seen here. The long
+//!   walk and the OpenShoe loop end within 0.25 m of their start height (−0.12 and −0.23 m).
 //! - The x-IMU reads 0.973 g at rest, a 0.26 m/s² vertical error against 9.81 m/s². Setting
 //!   gravity to the measured 9.54 m/s² moves the stairs' climb by 2 cm: the updates and the
 //!   position–velocity correlation remove a constant vertical acceleration error stride by
