@@ -6,7 +6,7 @@
 //! | --- | --- | --- |
 //! | `detector.kind` | SHOE | the only statistic that meets every figure below (also Skog et al.'s finding) |
 //! | `detector.window_s` | 0.025 s | flat from 0 to 0.06 s; 5–11 samples at 200–400 Hz |
-//! | `detector.threshold` γ | 7e4 | middle of the band 5e4–1e5 where all loops close (table 1) |
+//! | `detector.threshold` γ | 7e4 | the best OpenShoe closure of the sweep; every loop closes from 5e4 to 4e5, but above 1e5 the long walk and the spiral climb suffer (table 1) |
 //! | `detector.sigma_a_m_s2`, `sigma_g_rad_s` | 0.01 m/s², 0.1 °/s | OpenShoe's; only γσ² matters |
 //! | `detector.gate_speed_m_s` | 1 m/s | no resting foot's INS speed is that high; a mid-swing lull's is (section 6) |
 //! | `detector.min_run_s` | 0.1 s | a lull lasts tens of ms, a stance 150 ms or more |
