@@ -1,6 +1,8 @@
 //! Regenerates `docs/reproduction.md` and its figures: the paper's Tables 2 and 3 and its
 //! Figures 2, 9, 10 and 12, on walks from the simulator (crates/walk-sim) with the paper's
-//! IMU error model (`nimu`), through the whole pipeline with its default configuration.
+//! IMU error model (`nimu`), through the whole pipeline with its default configuration except
+//! the ZUPT filter's tilt noise, set for that IMU; and the comparisons that show what limits
+//! the factors (the default tilt noise, the cutoff attenuator, HDR on the true heading).
 //!
 //! ```text
 //! cargo run --release -p hdr --example reproduce_paper            # writes docs/
@@ -9,10 +11,12 @@
 #![allow(clippy::unwrap_used, clippy::expect_used, missing_docs)]
 
 use hdr::eval::{EvalOptions, Track, TrackEvaluation, Truth, evaluate_track};
+use hdr::hdr_core::{Attenuator, Hdr, HdrConfig};
 use hdr::pdr_zupt::ImuSample;
 use hdr::pipeline::{Pipeline, PipelineConfig};
 use hdr::plot::{self, PlotInput, Recorder};
 use hdr::walk_sim::{SimConfig, simulate};
+use std::f64::consts::PI;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -42,9 +46,39 @@ struct Run {
     evaluation: TrackEvaluation,
 }
 
-fn run(scenario: &str, seed: u64) -> Run {
+/// The ZUPT filter's roll/pitch process noise for the `nimu` walks [rad/√s]. The nIMU's
+/// horizontal gyro bias drifts by 0.1–0.3 °/s after the alignment and the 9-state filter has
+/// no bias states: with the default 1e-4 (right for the calibrated sensors of the shared
+/// recordings) it believes a tilt 3–7° off, stretches the steps and turns the heading.
+const NIMU_TILT_NOISE_RAD_RT_S: f64 = 1e-3;
+
+/// How a walk is processed.
+#[derive(Clone, Copy)]
+enum Setup {
+    /// The tables: the default pipeline with the tilt noise set for the nIMU.
+    Nimu,
+    /// The default pipeline as it is (tilt noise 1e-4).
+    DefaultFilter,
+    /// As [`Setup::Nimu`] with the cutoff attenuator instead of the cauchy one.
+    Cutoff,
+}
+
+impl Setup {
+    fn config(self) -> PipelineConfig {
+        let mut config = PipelineConfig::default();
+        if !matches!(self, Setup::DefaultFilter) {
+            config.pdr.filter.tilt_random_walk_rad_rt_s = NIMU_TILT_NOISE_RAD_RT_S;
+        }
+        if let Setup::Cutoff = self {
+            config.hdr.as_mut().unwrap().attenuator = Attenuator::Cutoff;
+        }
+        config
+    }
+}
+
+fn run(scenario: &str, seed: u64, setup: Setup) -> Run {
     let walk = simulate(&SimConfig::named(scenario, "nimu", seed).unwrap()).unwrap();
-    let mut pipeline = Pipeline::new(PipelineConfig::default()).unwrap();
+    let mut pipeline = Pipeline::new(setup.config()).unwrap();
     let mut recorder = Recorder::default();
     for s in &walk.samples {
         let sample = ImuSample::new(s.t_s, s.gyro_rad_s, s.accel_m_s2);
@@ -63,6 +97,42 @@ fn run(scenario: &str, seed: u64) -> Run {
         recorder,
         evaluation,
     }
+}
+
+/// HDR's error on a heading without any drift: the default filter fed the true foot yaw at
+/// the true footfalls. Its average heading error [°] (NOTES.md's, against that same yaw) is
+/// what HDR costs the walk's own turns and curves.
+fn hdr_on_true_heading(scenario: &str, seed: u64) -> f64 {
+    let walk = simulate(&SimConfig::named(scenario, "nimu", seed).unwrap()).unwrap();
+    let truth = &walk.truth_footfalls;
+    let mut hdr = Hdr::new(HdrConfig::default()).unwrap();
+    let mut sum = 0.0;
+    let mut true_change = 0.0;
+    for pair in truth.windows(2) {
+        let dt = pair[1].t_s - pair[0].t_s;
+        let d = pair[1].foot_yaw_rad - pair[0].foot_yaw_rad;
+        let d = (d + PI).rem_euclid(2.0 * PI) - PI;
+        true_change += d;
+        let step = hdr.step_heading_change(d, dt).unwrap();
+        sum += (step.heading_rad - true_change).to_degrees().abs();
+    }
+    sum / (truth.len() - 1) as f64
+}
+
+/// (mean uncorrected, mean HDR) average heading error [°], and the loops' shortest and
+/// longest track against their mean true length [%].
+fn summary(runs: &[Run]) -> (f64, f64, f64, f64) {
+    let m = mean(&runs.iter().map(errors).collect::<Vec<_>>());
+    let excess: Vec<f64> = runs
+        .iter()
+        .map(|r| {
+            let e = &r.evaluation.corrected;
+            100.0 * (e.track_distance_m / e.distance_m - 1.0)
+        })
+        .collect();
+    let lo = excess.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = excess.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    (m.0.1, m.1.1, lo, hi)
 }
 
 /// (final, average) heading error [°]: uncorrected, HDR.
@@ -139,10 +209,41 @@ fn main() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let figures = root.join("docs/figures");
 
-    let straight: Vec<Run> = (1..=3).map(|s| run("straight1000", s)).collect();
-    let loops: Vec<Run> = (1..=5).map(|s| run("loop1800", s)).collect();
-    let gentle: Vec<Run> = (1..=5).map(|s| run("loop1800_gentle", s)).collect();
-    let fig2 = run("figure2", 1);
+    let walks = |scenario: &str, n: u64, setup: Setup| -> Vec<Run> {
+        (1..=n).map(|seed| run(scenario, seed, setup)).collect()
+    };
+    let straight = walks("straight1000", 3, Setup::Nimu);
+    let loops = walks("loop1800", 5, Setup::Nimu);
+    let gentle = walks("loop1800_gentle", 5, Setup::Nimu);
+    let fig2 = run("figure2", 1, Setup::Nimu);
+    // What limits the factors: the same walks with the default filter, with the cutoff
+    // attenuator, and HDR on the true heading.
+    let compare = |scenario: &str, n: u64| {
+        let floor = (1..=n)
+            .map(|seed| hdr_on_true_heading(scenario, seed))
+            .sum::<f64>()
+            / n as f64;
+        (
+            summary(&walks(scenario, n, Setup::DefaultFilter)),
+            summary(&walks(scenario, n, Setup::Cutoff)),
+            floor,
+        )
+    };
+    let limits = [
+        (
+            "straight1000",
+            3,
+            summary(&straight),
+            compare("straight1000", 3),
+        ),
+        ("loop1800", 5, summary(&loops), compare("loop1800", 5)),
+        (
+            "loop1800_gentle",
+            5,
+            summary(&gentle),
+            compare("loop1800_gentle", 5),
+        ),
+    ];
 
     let t2: Vec<_> = straight.iter().map(errors).collect();
     let t3: Vec<_> = loops.iter().map(errors).collect();
@@ -180,7 +281,10 @@ fn main() {
          acceleration and temperature sensitivities that the paper blames for most of its drift, \
          drawn per seed as the paper's five different units were — through the whole pipeline with \
          its default configuration (SHOE detector, ZUPT filter, HDR with τ = 8 s, cauchy attenuator, \
-         i_c = 0.006 °/s, θw = 0.2 °/s). Walk *k* is seed *k*. Heading errors follow NOTES.md: the \
+         i_c = 0.006 °/s, θw = 0.2 °/s) except one setting made for this IMU: the ZUPT filter's \
+         roll/pitch process noise `pdr.filter.tilt_random_walk_rad_rt_s` = {NIMU_TILT_NOISE_RAD_RT_S:e} \
+         rad/√s instead of 1e-4, because the nIMU's horizontal gyro bias drifts after the alignment \
+         (below, *Positions*, for what the default does to these walks). Walk *k* is seed *k*. Heading errors follow NOTES.md: the \
          estimated heading change since the start against the true one at every footfall, \
          averaged (\"average\") and at the last footfall (\"final\"), not wrapped, so that a drift \
          of more than half a turn counts in full as in the paper's tables. The truth heading is the \
@@ -227,13 +331,6 @@ fn main() {
     };
     let (p2r, p2h) = position(&straight);
     let (p3r, p3h) = position(&loops);
-    let lengths: Vec<String> = loops
-        .iter()
-        .map(|r| {
-            let e = &r.evaluation.corrected;
-            format!("{:.0} m for {:.0} m", e.track_distance_m, e.distance_m)
-        })
-        .collect();
     let _ = write!(
         md,
         "## How ours compare, and why they differ\n\n\
@@ -244,47 +341,103 @@ fn main() {
          draws each seed's unit errors (acceleration sensitivity, temperature coefficient) from the \
          spread the paper describes, so walk *k* here is not the paper's walk *k*, and the \
          uncorrected averages ({:.0}° and {:.0}°, paper 34° and 85°) depend on which units the seeds \
-         draw. The factors depend on them too: HDR's own error is roughly constant (it comes from \
-         the path, not the gyro), so a walk with more drift shows a larger factor.\n\n\
-         **HDR's own error** is what is left with HDR ({:.1}° and {:.1}° average; paper 5.1° and 12°). \
-         On the straight walks it is the 180° turn: while the low-passed rate rises the controller \
-         still takes a few increments, and the turn's long tail in the low-passed rate pushes I the \
-         way of the turn before it decays (the figure2 test pins this: I moves 0.037 °/s through \
-         turn and tail, the basic HDR without attenuator 0.30 °/s). On the loops it is the curved \
-         street and the four turns, all in one sense. The loop's curve is our invention: the paper \
-         gives no geometry. `loop1800` curves 90° on a 150 m radius (0.5 °/s at walking speed), \
-         which the attenuator mostly recognises. A gentler curve, as slow as the drift itself, \
-         cannot be told from drift at all: on `loop1800_gentle` (60° on a 400 m radius, 0.19 °/s) \
-         HDR brings the average from {:.0}° to {:.1}° ({:.1}×) and the final from {:.0}° to {:.0}° ({:.1}×). \
-         Which kind Beal Avenue is, the paper does not say; its 7.1× suggests the first.\n\n\
-         **Positions.** The final position error, in % of the distance, is {p2r:.1} % uncorrected and \
-         {p2h:.1} % with HDR on the straight walks, {p3r:.1} % and {p3h:.1} % on the loops — far from the \
-         paper's \"1–2 % of distance\" for its ZUPT system, and not for heading reasons: with the \
-         `nimu` error model the INS's steps come out too long, increasingly so as the walk goes on \
-         (the HDR track lengths of the loops: {}). We have not explained this yet. It is the error \
-         model's doing (with the `tactical` model the same loops measure 1820 m for 1821 m), but no \
-         single term of it is: on loop 1, without the acceleration sensitivities the length is \
-         2102 m, without the temperature term 1992 m, without bias instability 2002 m, against \
-         2090 m with all of them. Our suspicion is the 9-state filter (no gyro-bias states, tuned \
-         for far quieter sensors) letting tilt errors build up under the drifting pitch and roll \
-         biases; an error-state filter with bias states would test it. HDR corrects only the \
+         draw. The factors depend on them too: HDR's own error hardly depends on the drift (it \
+         comes from the path), so a walk with more drift shows a larger factor.\n\n",
+        m2.0.1, m3.0.1,
+    );
+    let _ = write!(
+        md,
+        "## What limits the factors\n\n\
+         The same walks processed four ways: as in the tables; with the default tilt noise \
+         (1e-4 rad/√s); as in the tables with the cutoff attenuator instead of the cauchy one \
+         (same θw = 0.2 °/s); and HDR alone on the *true* foot yaw at the true footfalls, a \
+         heading without any drift, whose error is what HDR itself costs the walk's turns and \
+         curves. Average heading errors, mean of the walks; the last column is the shortest and \
+         the longest HDR track against its true length.\n\n\
+         | walks | processed | average, uncorrected | average, HDR | improvement | track length |\n\
+         | --- | --- | ---: | ---: | ---: | ---: |\n"
+    );
+    for (name, n, tables, (default_filter, cutoff, floor)) in &limits {
+        let mut row = |what: &str, (raw, hdr, lo, hi): (f64, f64, f64, f64)| {
+            let _ = writeln!(
+                md,
+                "| `{name}` ({n}) | {what} | {raw:.1}° | {hdr:.1}° | {:.1}× | {lo:+.1} … {hi:+.1} % |",
+                raw / hdr
+            );
+        };
+        row("as in the tables", *tables);
+        row("default tilt noise", *default_filter);
+        row("cutoff attenuator", *cutoff);
+        let _ = writeln!(
+            md,
+            "| `{name}` ({n}) | HDR on the true heading | 0° | {floor:.1}° | – | – |"
+        );
+    }
+    let (_, (_, loop_hdr, _, _), (loop_default, loop_cutoff, loop_floor)) =
+        (limits[1].0, limits[1].2, limits[1].3);
+    let (_, _, (gentle_default, _, gentle_floor)) = (limits[2].0, limits[2].2, limits[2].3);
+    let _ = write!(
+        md,
+        "\n**HDR's own error** is the largest part of what is left on the loops. On the true \
+         heading, with no drift at all, HDR averages {loop_floor:.1}° on `loop1800`, about what it \
+         leaves on the drifting walks ({loop_hdr:.1}°): with the drift removed, the walk's own \
+         curve is the limit. `loop1800` curves 90° on a 150 m radius (0.5 °/s at walking speed; \
+         the paper gives no geometry for Beal Avenue). At 0.5 °/s the cauchy attenuator with θw = \
+         0.2 °/s still lets the controller take 14 % of each increment, and more as I grows, \
+         because the attenuator reads the corrected rate: over the curve −I climbs by about \
+         0.3 °/s whatever the drift is, and HDR takes 25–38° off the 90° (the figure comes from \
+         an instrumented run of seeds 1–5, not from this script). The cutoff attenuator stops the \
+         controller outright above θw and leaves {:.1}° ({:.1}×) on the same loops, at the cost of \
+         a sharper choice of θw (`hdr_core::defaults`, where the defaults were chosen on a loop \
+         curving at 95 m, 0.78 °/s, which the cauchy attenuator mostly recognises). A gentler \
+         curve, as slow as the drift itself, cannot be told from drift at all: on \
+         `loop1800_gentle` (60° on a 400 m radius, 0.19 °/s) HDR on the true heading averages \
+         {gentle_floor:.1}°, and the drifting walks come from {:.0}° to {:.1}° ({:.1}×), final \
+         {:.0}° to {:.0}° ({:.1}×). On the straight walks HDR's error is the 180° turn: while the \
+         low-passed rate rises the controller still takes a few increments, and the turn's long \
+         tail in the low-passed rate pushes I the way of the turn before it decays (the figure2 \
+         test pins this: I moves 0.037 °/s through turn and tail, the basic HDR without \
+         attenuator 0.30 °/s).\n\n\
+         **Positions.** The final position error, in % of the distance, is {p2r:.1} % uncorrected \
+         and {p2h:.1} % with HDR on the straight walks, {p3r:.1} % and {p3h:.1} % on the loops: the \
+         heading error, not the step length (the tracks measure their true length within the \
+         percentages of the table). The paper's \"1–2 % of distance\" is for its own ZUPT system \
+         and walks.\n\n\
+         **The default tilt noise on these walks.** The 9-state filter has no gyro-bias states. \
+         The nIMU's horizontal gyro bias, left after the alignment, drifts by 0.1–0.3 °/s during \
+         the walk (bias instability, the g² sensitivity and the temperature term together; no \
+         one of them alone). With the default roll/pitch process noise of 1e-4 rad/√s, right \
+         for the calibrated sensors of the shared recordings (`pdr_zupt::defaults`: 1e-3 costs \
+         the OpenShoe loop 0.14 → 0.34 m), the filter believes its tilt to 0.05° while it is \
+         3–7° off. That tilt leaks about 1 m/s² of gravity into each swing, and the stance \
+         updates, through the yaw–tilt and the yaw–position correlations, move the position \
+         along the track and turn the heading. The steps come out too long, more so as the walk \
+         goes on (the loops' tracks above); the heading is turned the way the walk turns (an \
+         instrumented filter counted +112, +52, +198, +133 and −36° of yaw corrections on loops \
+         1–5; on the mirrored, clockwise loops the sign flips). With the default the loops' \
+         uncorrected error is larger and HDR's smaller ({loop_default_hdr:.1}°, \
+         {loop_default_factor:.1}×): the over-turn in the curve cancels part of HDR's \
+         under-turn there. That is a filter fault flattering HDR, so the tables use a tilt noise \
+         that covers the bias (b·√T_stride: 1e-3 rad/√s covers 0.05 °/s; from 3e-4 to 3e-3 the \
+         loops' lengths are within 2 %). On `loop1800_gentle` the default gives {gentle_default_hdr:.1}°. \
+         The lasting fix is an error-state filter with gyro-bias states. HDR corrects only the \
          heading; the step lengths are the INS's.\n\n\
          **What is the same.** HDR's structure (Eqs. 2–12 as NOTES.md tabulates them), τ = 8 s, \
          T_bias = 30 s of standing, one set of parameters for every walk. **What is not.** The \
          attenuator's formula (Eq. 7 was lost; ours is the cauchy form of NOTES.md), i_c and θw \
          (chosen by the experiment in `hdr_core::defaults`), the INS (ours: a 9-state ZUPT filter \
-         as in OpenShoe), and the walks.\n",
-        m2.0.1,
-        m3.0.1,
-        m2.1.1,
-        m3.1.1,
+         as in OpenShoe, its tilt noise set for the nIMU), and the walks.\n",
+        loop_cutoff.1,
+        loop_cutoff.0 / loop_cutoff.1,
         mg.0.1,
         mg.1.1,
         mg.0.1 / mg.1.1,
         mg.0.0,
         mg.1.0,
         mg.0.0 / mg.1.0,
-        lengths.join(", ")
+        loop_default_hdr = loop_default.1,
+        loop_default_factor = loop_default.0 / loop_default.1,
+        gentle_default_hdr = gentle_default.1,
     );
     files.push((root.join("docs/reproduction.md"), md));
 

@@ -91,24 +91,59 @@ fn check_footfalls(name: &str, runs: &[Outcome]) {
     }
 }
 
+/// The pipeline's defaults, and the same with the ZUPT filter's tilt noise set for the nIMU
+/// (1e-3 rad/√s, as docs/reproduction.md's tables: with the default the filter's yaw updates
+/// turn the heading the way the walk turns, see below).
+fn setups() -> [(&'static str, PipelineConfig); 2] {
+    let mut tilt = PipelineConfig::default();
+    tilt.pdr.filter.tilt_random_walk_rad_rt_s = 1e-3;
+    [
+        ("defaults", PipelineConfig::default()),
+        ("tilt noise 1e-3", tilt),
+    ]
+}
+
+/// Seeds 1–5 of a scenario with a configuration, two at a time.
+fn seeds_with(scenario: &'static str, config: &PipelineConfig) -> Vec<Outcome> {
+    thread::scope(|s| {
+        let handles: Vec<_> = (1..=5)
+            .map(|seed| s.spawn(move || outcome_with(scenario, "nimu", seed, *config)))
+            .collect();
+        handles.into_iter().map(|h| h.join().unwrap()).collect()
+    })
+}
+
 /// The paper's Section 5.1 walk: HDR cuts the average and the final heading error (mean of
 /// the five walks, as the paper's "average of 3 walks" column) at least 5×.
 #[test]
 fn straight1000_nimu_hdr_cuts_heading_error_5x() {
-    let runs = seeds("straight1000", "nimu");
-    check_footfalls("straight1000", &runs);
-    let (avg_raw, avg, fin_raw, fin) = report("straight1000 nimu", &runs);
-    assert!(avg_raw >= 5.0 * avg, "average {avg_raw:.1}° → {avg:.1}°");
-    assert!(fin_raw >= 5.0 * fin, "final {fin_raw:.1}° → {fin:.1}°");
+    for (name, config) in setups() {
+        let runs = seeds_with("straight1000", &config);
+        check_footfalls("straight1000", &runs);
+        let (avg_raw, avg, fin_raw, fin) = report(&format!("straight1000 nimu, {name}"), &runs);
+        assert!(
+            avg_raw >= 5.0 * avg,
+            "{name}: average {avg_raw:.1}° → {avg:.1}°"
+        );
+        assert!(
+            fin_raw >= 5.0 * fin,
+            "{name}: final {fin_raw:.1}° → {fin:.1}°"
+        );
+    }
 }
 
 /// The paper's Section 5.2 loop: HDR cuts the average heading error at least 4×.
 #[test]
 fn loop1800_nimu_hdr_cuts_heading_error_4x() {
-    let runs = seeds("loop1800", "nimu");
-    check_footfalls("loop1800", &runs);
-    let (avg_raw, avg, _, _) = report("loop1800 nimu", &runs);
-    assert!(avg_raw >= 4.0 * avg, "average {avg_raw:.1}° → {avg:.1}°");
+    for (name, config) in setups() {
+        let runs = seeds_with("loop1800", &config);
+        check_footfalls("loop1800", &runs);
+        let (avg_raw, avg, _, _) = report(&format!("loop1800 nimu, {name}"), &runs);
+        assert!(
+            avg_raw >= 4.0 * avg,
+            "{name}: average {avg_raw:.1}° → {avg:.1}°"
+        );
+    }
 }
 
 /// A tactical-grade IMU needs no HDR: the uncorrected track closes within 1 % of the
