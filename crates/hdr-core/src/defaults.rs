@@ -96,11 +96,22 @@
 //! error, uncorrected → HDR:
 //!
 //! ```text
+//! pipeline defaults:
 //! straight1000 (1000 m, 13 min)   average 64.6° → 6.5° (10×)     final 137.2° → 6.0° (23×)
 //! loop1800     (1820 m, 23 min)   average 149.5° → 20.3° (7.4×)  final 328.5° → 34.2° (9.6×)
+//! ZUPT filter tilt noise 1e-3 (set for the nIMU):
+//! straight1000                    average 58.5° → 5.9° (9.9×)    final 118.3° → 6.2° (19×)
+//! loop1800                        average 107.8° → 26.4° (4.1×)  final 219.2° → 54.3° (4.0×)
 //! ```
 //!
 //! (The paper: 6.7× and 15× on its straight walks, 7.1× and 9.4× on its loops; see
-//! docs/reproduction.md.) On the loop HDR's own errors — the curved street and the tails of
-//! the four turns, all in one sense — are what remains, and `loop1800_gentle`, whose curve is
-//! as slow as the drift, shows how much worse it gets when a curve looks like drift.
+//! docs/reproduction.md.) With the default tilt noise the filter's yaw updates over-turn the
+//! nIMU walks the way they turn, which inflates the uncorrected loops and flatters HDR on
+//! them; with the tilt noise set for the nIMU the loops' step lengths are right and what
+//! remains is HDR's own error: on the true heading, without any drift, HDR already averages
+//! 24.6° on `loop1800`, because at the curved street's 0.5 °/s (150 m radius) the cauchy
+//! attenuator with θw = 0.2 °/s still lets the controller take part of the curve (the
+//! cutoff attenuator leaves 7.5° there, 14.3×). The experiment above chose θw on a loop
+//! curving at 95 m (0.78 °/s); a walk with slower curves would choose differently, and
+//! `loop1800_gentle`, whose curve is as slow as the drift, shows how much worse it gets when
+//! a curve looks like drift.
