@@ -672,7 +672,8 @@ pub struct DriftPoint {
 /// How well −I follows the true drift.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct DriftEvaluation {
-    /// The drift while standing, which the alignment removes \[°/s].
+    /// The drift while standing, which the alignment removes \[°/s] (0 for the simulator's
+    /// truth, whose drift is already net of it: see [`Truth::static_drift_rad_s`]).
     pub static_drift_deg_s: f64,
     /// Mean true drift left for HDR over the matched footfalls after the start \[°/s].
     pub mean_truth_deg_s: f64,

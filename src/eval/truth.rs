@@ -51,7 +51,9 @@ pub struct TruthPoint {
     pub position_m: [f64; 3],
     /// Yaw of the sensor \[rad], counter-clockwise from +x, wrapped or continuous.
     pub heading_rad: Option<f64>,
-    /// The vertical-axis gyro drift at this time \[rad/s] (the simulator knows it).
+    /// The heading drift of the gyro at this time \[rad/s] (the simulator knows it: its
+    /// `drift_up`, already net of the standing bias that the alignment removes in body
+    /// axes, so its standing value is 0).
     pub drift_up_rad_s: Option<f64>,
 }
 
@@ -343,7 +345,10 @@ impl Truth {
     }
 
     /// The drift the gyro had while standing before `t_start_s` (what the alignment's ε0
-    /// removes), so that the drift left for HDR is `drift_up − static`. Footfalls: the
+    /// removes), so that the drift left for HDR is `drift_up − static`: 0 for the
+    /// simulator's truth, whose drift is already net of ε0 (removed in body axes, which
+    /// a vertical drift less its standing value is not once the foot pitches); a drift
+    /// column from elsewhere may still hold the standing bias. Footfalls: the
     /// first footfall's drift (the simulator averages it over the standing period). Samples:
     /// the mean over the samples up to `t_start_s`. `None` without drift or without samples
     /// before the start.

@@ -22,6 +22,7 @@ fn only(term: &str) -> ImuErrorModel {
             m.temperature_tau_s = full.temperature_tau_s;
         }
         "flicker" => m.gyro_bias_instability_rad_s = full.gyro_bias_instability_rad_s,
+        "sf" => m.gyro_scale_factor_sd = full.gyro_scale_factor_sd,
         _ => m = full,
     }
     m
@@ -46,10 +47,10 @@ fn main() -> Result<(), SimError> {
         walking.iter().sum::<f64>() / walking.len() as f64
     );
     println!("{scenario}: final drift-only heading error, degrees, per term alone");
-    println!("  seed        g       g2     temp  flicker      all");
+    println!("  seed        g       g2     temp  flicker       sf      all");
     for seed in 1..=seeds {
         let mut row = format!("  {seed:4}");
-        for term in ["g", "g2", "temp", "flicker", "all"] {
+        for term in ["g", "g2", "temp", "flicker", "sf", "all"] {
             let mut c = SimConfig::named(&scenario, "perfect", seed)?;
             c.imu = only(term);
             let w = simulate(&c)?;

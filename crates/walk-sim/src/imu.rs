@@ -551,11 +551,22 @@ pub struct ImuSample {
 pub struct SensorErrors {
     /// The slowly varying gyro error (turn-on bias + bias instability + temperature +
     /// g- and g²-sensitivity) in body axes, rad/s. White noise, scale-factor error and
-    /// quantisation are not included: this is the "drift" that HDR tracks.
+    /// quantisation are not included.
     pub gyro_drift_body_rad_s: [f64; 3],
-    /// Its component about the navigation frame's vertical (ENU z), rad/s: the heading-rate
-    /// error, what HDR's −I should follow (after the static bias ε0 is removed).
-    pub gyro_drift_up_rad_s: f64,
+    /// The gyro's whole error but its white noise and quantisation: the slow error plus the
+    /// scale-factor error times the true rate, `s_g ω + drift`, in body axes, rad/s. The
+    /// scale-factor part matters to the heading even on a straight walk: the foot's pitch
+    /// and roll during the swing go out of phase (a coning motion), and unequal scale
+    /// factors on the two axes rectify it into a steady heading rate. Minus its standing
+    /// mean in body axes (what an ideal alignment's ε0 removes), this is the drift that HDR
+    /// tracks: see [`TruthSample::drift_up_rad_s`](crate::TruthSample::drift_up_rad_s).
+    pub gyro_error_body_rad_s: [f64; 3],
+    /// Its component about the navigation frame's vertical (ENU z) in the true attitude,
+    /// rad/s. While standing this is the heading-rate bias (the paper's scalar ε0). While
+    /// walking it is *not* the heading-rate error left after the alignment: the alignment
+    /// removes ε0 in body axes, and the pitching foot turns the horizontal biases into and
+    /// out of the vertical.
+    pub gyro_error_up_rad_s: f64,
 }
 
 /// A stateful IMU: the error model realised for one unit and one sample rate.
@@ -611,7 +622,7 @@ impl Sensor {
 
     /// Measures one sample. Call once per sample, in time order (the noise processes step
     /// by one sample period each call). `body_to_nav` is the true attitude, used only to
-    /// report the vertical component of the drift.
+    /// report the vertical component of the error.
     pub fn measure(
         &mut self,
         t_s: f64,
@@ -627,6 +638,7 @@ impl Sensor {
         let gb = self.gyro_flicker.next();
         let ab = self.accel_flicker.next();
         let mut drift = [0.0; 3];
+        let mut error = [0.0; 3];
         let mut gyro = [0.0; 3];
         let mut accel = [0.0; 3];
         for i in 0..3 {
@@ -648,6 +660,7 @@ impl Sensor {
             } else {
                 0.0
             };
+            error[i] = u.gyro_scale_factor[i] * angular_rate_rad_s[i] + drift[i];
             gyro[i] = quantise(
                 (1.0 + u.gyro_scale_factor[i]) * angular_rate_rad_s[i] + drift[i] + wg,
                 m.gyro_range_rad_s,
@@ -662,7 +675,7 @@ impl Sensor {
             );
         }
         let r = body_to_nav[2];
-        let up = r[0] * drift[0] + r[1] * drift[1] + r[2] * drift[2];
+        let up = r[0] * error[0] + r[1] * error[1] + r[2] * error[2];
         (
             ImuSample {
                 t_s,
@@ -671,7 +684,8 @@ impl Sensor {
             },
             SensorErrors {
                 gyro_drift_body_rad_s: drift,
-                gyro_drift_up_rad_s: up,
+                gyro_error_body_rad_s: error,
+                gyro_error_up_rad_s: up,
             },
         )
     }
@@ -764,7 +778,8 @@ mod tests {
         let (x, e) = s.measure(1.0, [0.1, -0.2, 3.0], [1.0, 2.0, 9.0], &r);
         assert_eq!(x.gyro_rad_s, [0.1, -0.2, 3.0]);
         assert_eq!(x.accel_m_s2, [1.0, 2.0, 9.0]);
-        assert_eq!(e.gyro_drift_up_rad_s, 0.0);
+        assert_eq!(e.gyro_error_up_rad_s, 0.0);
+        assert_eq!(e.gyro_error_body_rad_s, [0.0; 3]);
     }
 
     #[test]

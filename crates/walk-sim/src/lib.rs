@@ -3,8 +3,9 @@
 //! The paper's recordings are not public. This crate walks a virtual person along a path,
 //! derives what an IMU on the instrumented shoe would sense, adds the errors of a chosen IMU,
 //! and keeps the exact truth: every footfall's position, heading and foot yaw, the pose at any
-//! instant, and the part of the vertical gyro reading that is drift, which is the quantity
-//! HDR's `−I` tries to track.
+//! instant, and the heading drift an INS with an ideal alignment keeps (the gyro's error
+//! less its standing mean in body axes, about the vertical), which is the quantity HDR's
+//! `−I` tries to track.
 //!
 //! ```
 //! use walk_sim::{Scenario, SimConfig, simulate};
@@ -106,20 +107,32 @@
 //! - the sensitivities' magnitudes are log-uniform over ±0.35 decades (a factor of 5 between
 //!   units) with random signs, so every unit is strongly affected, as all of the paper's were.
 //!
-//! Integrating the vertical drift alone over the walk (what an uncorrected pipeline with a
-//! perfect ε0 would show: [`TruthFootfall::drift_heading_rad`], printed by
+//! The drift HDR has to remove ([`TruthSample::drift_up_rad_s`]) is the vertical component,
+//! in the true attitude, of the gyro's error less its standing mean *in body axes*: that is
+//! what the alignment's ε0 removes. It is not the vertical component less its standing
+//! value: while walking the foot pitches, so a horizontal bias that ε0 removed exactly would
+//! otherwise count as drift (about the bias times the mean sine of the pitch over a stride:
+//! 0.008–0.027 °/s on `loop1800` seeds 1–5). The scale-factor error counts too: the foot's
+//! pitch and roll over the swing are out of phase, and unequal scale factors on the two axes
+//! rectify that coning into a steady heading rate (up to 0.06 °/s on the `nimu` units, 80° on
+//! `loop1800` seed 2).
+//!
+//! Integrating that drift alone over the walk (what an uncorrected pipeline with an ideal
+//! alignment would show: [`TruthFootfall::drift_heading_rad`], printed by
 //! `cargo run --release -p walk-sim --example uncorrected_drift -- 20`) gives:
 //!
 //! | scenario | seed 1 | 2 | 3 | 4 | 5 | mean of seeds 1–20 | paper |
 //! | --- | --- | --- | --- | --- | --- | --- | --- |
-//! | `straight1000` final | 159° | 59° | 124° | 83° | −237° | 87° | 83° |
-//! | `straight1000` average | 86° | 27° | 59° | 50° | 105° | 43° | 34° |
-//! | `loop1800` final | 261° | 141° | 245° | 81° | −489° | 170° | 197° |
-//! | `loop1800` average | 143° | 59° | 115° | 67° | 219° | 81° | 85° |
+//! | `straight1000` final | 150° | 19° | 164° | 93° | −240° | 90° | 83° |
+//! | `straight1000` average | 81° | 7° | 78° | 55° | 107° | 44° | 34° |
+//! | `loop1800` final | 244° | 68° | 316° | 99° | −495° | 174° | 197° |
+//! | `loop1800` average | 134° | 23° | 151° | 76° | 222° | 83° | 85° |
 //!
-//! (`examples/drift_terms.rs` splits these into the terms.) A real uncorrected pipeline adds
-//! the noise of its ε0 estimate (ARW over 30 s: 0.013 °/s, about 16° in 20 minutes) and the
-//! angle random walk itself (about 2.5° in 20 minutes).
+//! (`examples/drift_terms.rs` splits these into the terms, which add up.) A real uncorrected
+//! pipeline adds the noise of its ε0 estimate (pdr-zupt's alignment weights the last 2 s of
+//! the standing: ARW/√(2 × 2 s) = 0.037 °/s per axis, about 44° in 20 minutes, ±0.02–0.04 °/s
+//! on the `loop1800` seeds 1–5) and the angle random walk itself (about 2.5° in 20
+//! minutes).
 //!
 //! # Measured figures
 //!

@@ -170,9 +170,12 @@ impl Walk {
                 accelerometer: "specific force, +g on the up axis at rest",
                 gravity_model: "constant 9.80665 m/s^2 along -z; no Earth rotation",
                 footfall: "middle of a stance phase of the instrumented foot",
-                drift: "drift_up = ENU-vertical component of the gyro's slow error (turn-on \
-                        bias, bias instability, temperature, g- and g^2-sensitivity); \
-                        drift_heading = its integral from footfall 0 minus the standing mean",
+                drift: "drift_up = the heading drift an INS with an ideal alignment keeps: \
+                        the ENU-vertical component, in the true attitude, of the gyro's error \
+                        (turn-on bias, bias instability, temperature, g- and g^2-sensitivity, \
+                        scale factor times rate; not white noise or quantisation) minus its \
+                        mean over the standing before footfall 0 in body axes (0 while \
+                        standing); drift_heading = its integral from footfall 0",
             },
             files: OUTPUT_FILES,
             unit: &s.unit,

@@ -4,9 +4,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{SimError, check_range};
 use crate::gait::GaitConfig;
-use crate::imu::{ImuErrorModel, ImuSample, Sensor, UnitErrors};
+use crate::imu::{ImuErrorModel, ImuSample, Sensor, SensorErrors, UnitErrors};
 use crate::scenario::Scenario;
-use crate::trajectory::{GRAVITY_M_S2, Trajectory};
+use crate::trajectory::{FootState, GRAVITY_M_S2, Trajectory};
 
 /// Everything that defines a simulated walk. Same configuration, same bytes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -89,13 +89,13 @@ pub struct TruthFootfall {
     pub segment: usize,
     /// Distance from the previous footfall's IMU position, metres (0 for footfall 0).
     pub step_m: f64,
-    /// Mean vertical-axis gyro drift over the interval since the previous footfall (over the
-    /// standing period for footfall 0), rad/s: see
-    /// [`SensorErrors::gyro_drift_up_rad_s`](crate::SensorErrors::gyro_drift_up_rad_s).
+    /// The heading drift, rad/s (see [`TruthSample::drift_up_rad_s`]), averaged over the
+    /// interval since the previous footfall (over the standing period for footfall 0, where
+    /// it is 0 up to rounding: the standing bias is what the alignment removes).
     pub drift_up_rad_s: f64,
-    /// Heading error, radians, that the drift alone causes from footfall 0 to here once the
-    /// static bias is removed: `∫ (drift_up − static mean) dt`. This is what an uncorrected
-    /// pipeline with a perfect ε0 estimate would show.
+    /// Heading error, radians, that the drift alone causes from footfall 0 to here:
+    /// `∫ drift_up dt`. This is what an uncorrected pipeline with an ideal alignment (ε0 the
+    /// noise-free standing mean) would show.
     pub drift_heading_rad: f64,
 }
 
@@ -114,7 +114,15 @@ pub struct TruthSample {
     pub pitch_rad: f64,
     /// Yaw, radians, continuous.
     pub yaw_rad: f64,
-    /// Vertical-axis gyro drift at this instant, rad/s.
+    /// The heading drift at this instant, rad/s: the heading-rate error an INS with an ideal
+    /// alignment keeps. That alignment removes the gyro's standing bias ε0 in body axes, so
+    /// this is `u(t) · (e(t) − ε0)`, with `e` the gyro's error but its white noise and
+    /// quantisation (slow error plus scale-factor error times rate,
+    /// [`SensorErrors::gyro_error_body_rad_s`](crate::SensorErrors::gyro_error_body_rad_s)),
+    /// ε0 its mean over the standing before footfall 0, and `u(t)` the vertical in body
+    /// axes (the third row of the true body-to-ENU rotation). It is 0 while standing, and
+    /// not the vertical component of the error less its standing value: a horizontal
+    /// bias reaches the heading through the foot's pitch over the swing.
     pub drift_up_rad_s: f64,
     /// Foot flat and still.
     pub stance: bool,
@@ -144,8 +152,8 @@ pub struct WalkSummary {
     pub walk_start_s: f64,
     /// Time of the last footfall, seconds.
     pub walk_end_s: f64,
-    /// Mean vertical-axis drift during the standing period (what a perfect ε0 estimate
-    /// would remove), rad/s.
+    /// Mean vertical component of the gyro error during the standing period (the paper's
+    /// scalar ε0: what a perfect alignment removes from the heading rate there), rad/s.
     pub static_drift_up_rad_s: f64,
     /// Drift-only heading error at the last footfall, radians.
     pub final_drift_heading_rad: f64,
@@ -183,6 +191,26 @@ impl Walk {
     }
 }
 
+/// The standing before footfall 0: each sample with its state and its sensor errors.
+type Standing = Vec<(usize, FootState, SensorErrors)>;
+
+/// Ends the standing: the mean gyro error over it in body axes (what an ideal alignment's ε0
+/// removes) and about the vertical; then `record` takes each standing sample with that bias.
+fn end_standing(
+    standing: &mut Standing,
+    record: &mut impl FnMut(usize, &FootState, &SensorErrors, &[f64; 3], usize) -> f64,
+) -> ([f64; 3], f64) {
+    let k = standing.len().max(1) as f64;
+    let mean =
+        |f: &dyn Fn(&SensorErrors) -> f64| standing.iter().map(|(_, _, e)| f(e)).sum::<f64>() / k;
+    let bias: [f64; 3] = core::array::from_fn(|i| mean(&|e| e.gyro_error_body_rad_s[i]));
+    let up = mean(&|e| e.gyro_error_up_rad_s);
+    for (j, s, e) in standing.drain(..) {
+        record(j, &s, &e, &bias, 0);
+    }
+    (bias, up)
+}
+
 /// Simulates the walk described by `config`.
 pub fn simulate(config: &SimConfig) -> Result<Walk, SimError> {
     config.validate()?;
@@ -204,50 +232,27 @@ pub fn simulate(config: &SimConfig) -> Result<Walk, SimError> {
 
     let mut samples = Vec::with_capacity(n);
     let mut truth_samples = Vec::with_capacity(n / dec + 1);
-    // Per footfall interval: sum and count of the vertical drift.
+    // Per footfall interval: sum and count of the drift.
     let mut sums = vec![(0.0f64, 0usize); plan.len()];
     let mut heading_at = vec![0.0f64; plan.len()];
-    let (mut stand_sum, mut stand_n) = (0.0, 0usize);
-    let mut static_mean = 0.0;
+    // The standing before footfall 0, held until its mean error is known: the drift is the
+    // error minus that mean in body axes (what an ideal alignment's ε0 removes), projected
+    // on the vertical in the true attitude.
+    let mut standing = Standing::new();
+    let mut bias: Option<[f64; 3]> = None;
     let mut heading = 0.0;
     let mut next = 0usize; // next footfall whose time has not been reached
-    for j in 0..n {
-        // On a whole-nanosecond grid: the time MCAP stores (u64 ns) then reads back as the
-        // very same f64, so a walk gives the identical track from CSV and from MCAP.
-        let t = libm::round(j as f64 * 1e9 / rate) / 1e9;
-        while next < plan.len() && t >= plan[next].t_s {
-            heading_at[next] = heading;
-            if next == 0 {
-                static_mean = if stand_n > 0 {
-                    stand_sum / stand_n as f64
-                } else {
-                    0.0
-                };
-            }
-            next += 1;
-        }
-        let s = trajectory.state_at(t);
-        let (sample, err) = sensor.measure(
-            t,
-            s.angular_rate_rad_s,
-            s.specific_force_m_s2,
-            &s.body_to_nav,
-        );
-        let d = err.gyro_drift_up_rad_s;
-        if t < t0 {
-            stand_sum += d;
-            stand_n += 1;
-        } else {
-            heading += (d - static_mean) * dt;
-        }
+    let mut record = |j: usize, s: &FootState, err: &SensorErrors, bias: &[f64; 3], next: usize| {
+        let r = s.body_to_nav[2];
+        let e = err.gyro_error_body_rad_s;
+        let d = (0..3).map(|i| r[i] * (e[i] - bias[i])).sum::<f64>();
         if next < plan.len() {
             sums[next].0 += d;
             sums[next].1 += 1;
         }
-        samples.push(sample);
-        if j % dec == 0 {
+        if j.is_multiple_of(dec) {
             truth_samples.push(TruthSample {
-                t_s: t,
+                t_s: s.t_s,
                 position_m: s.position_m,
                 velocity_m_s: s.velocity_m_s,
                 roll_rad: s.roll_rad,
@@ -257,6 +262,41 @@ pub fn simulate(config: &SimConfig) -> Result<Walk, SimError> {
                 stance: s.stance,
             });
         }
+        d
+    };
+    let mut static_up = 0.0;
+    for j in 0..n {
+        // On a whole-nanosecond grid: the time MCAP stores (u64 ns) then reads back as the
+        // very same f64, so a walk gives the identical track from CSV and from MCAP.
+        let t = libm::round(j as f64 * 1e9 / rate) / 1e9;
+        while next < plan.len() && t >= plan[next].t_s {
+            heading_at[next] = heading;
+            next += 1;
+        }
+        let s = trajectory.state_at(t);
+        let (sample, err) = sensor.measure(
+            t,
+            s.angular_rate_rad_s,
+            s.specific_force_m_s2,
+            &s.body_to_nav,
+        );
+        samples.push(sample);
+        if t < t0 {
+            standing.push((j, s, err));
+            continue;
+        }
+        let b = match bias {
+            Some(b) => b,
+            None => {
+                let b;
+                (b, static_up) = end_standing(&mut standing, &mut record);
+                *bias.insert(b)
+            }
+        };
+        heading += record(j, &s, &err, &b, next) * dt;
+    }
+    if bias.is_none() {
+        static_up = end_standing(&mut standing, &mut record).1;
     }
     while next < plan.len() {
         heading_at[next] = heading;
@@ -308,7 +348,7 @@ pub fn simulate(config: &SimConfig) -> Result<Walk, SimError> {
         duration_s,
         walk_start_s: t0,
         walk_end_s: plan[last].t_s,
-        static_drift_up_rad_s: static_mean,
+        static_drift_up_rad_s: static_up,
         final_drift_heading_rad: truth_footfalls[last].drift_heading_rad,
         mean_abs_drift_heading_rad: mean_abs,
         gravity_m_s2: GRAVITY_M_S2,
