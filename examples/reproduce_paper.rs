@@ -302,8 +302,11 @@ fn main() {
         "\n## Figures\n\n\
          **Figure 2** — −I against the drift, on the paper's Figure 2 situation (`figure2`: straight, \
          a 180° turn from 500.9 s to 511.7 s, straight again), seed 1. The true drift is the \
-         simulated gyro's vertical error minus its standing mean (what the alignment removes), \
-         averaged over each step. RMS of (−I − drift) over the walk: {:.3} °/s; mean drift {:.3} °/s, \
+         heading drift an ideal alignment leaves: the simulated gyro's error (all but white noise \
+         and quantisation) less its standing mean in body axes (what the alignment's ε0 removes), \
+         about the vertical in the true attitude, averaged over each step. The pipeline's own ε0 \
+         weights the last 2 s of the standing, and its noise shifts the drift the INS has from \
+         this by a near-constant few hundredths of a °/s per walk (ARW/√4 s = 0.037 °/s). RMS of (−I − drift) over the walk: {:.3} °/s; mean drift {:.3} °/s, \
          mean −I {:.3} °/s.\n\n![Figure 2](figures/figure2_drift.svg)\n\n\
          **Figure 9** — heading with and without HDR, walk 2 of Table 2.\n\n\
          ![Figure 9](figures/figure9_heading.svg)\n\n\
