@@ -99,8 +99,11 @@
 //!    HDR turns the curve into a ramp slower than ρ.
 //! 2. *HDR lagging behind a change of the drift.* After the loop's first corner the INS
 //!    heading on several walks drifts 25–30° in 70 footfalls on top of what the gyro's
-//!    vertical drift explains (the INS's own heading error grows at corners; walk-sim's
-//!    `drift_heading_rad` does not show it), and HDR follows it only slowly. That is a ramp
+//!    vertical drift explains (the ZUPT filter's yaw updates: with the default tilt noise
+//!    the filter trusts a tilt degrees off on the nIMU walks and, for minutes after each
+//!    corner, turns the heading the way the walk turns, see docs/reproduction.md, "The
+//!    default tilt noise"; walk-sim's `drift_heading_rad` is the gyro's and does not
+//!    contain them), and HDR follows it only slowly. That is a ramp
 //!    too, and on walks 11 and 12 following it was what kept HDE on the corridor; simply
 //!    rolling back at every ramp made those walks as bad as HDR alone (26° and 24° against
 //!    7° and 3°). Keeping the drift explanation in reserve brings them back (11° and 5°).
