@@ -936,7 +936,8 @@ impl TrackEvaluation {
             let _ = writeln!(
                 s,
                 "−I follows the true drift with an RMS difference of {:.4} °/s (true drift {:+.4} °/s \
-                 on average, −I {:+.4} °/s; static {:+.4} °/s removed at the start)",
+                 on average, −I {:+.4} °/s; the truth's drift while standing, {:+.4} °/s, which \
+                 the alignment removes, is taken off it)",
                 d.rms_error_deg_s, d.mean_truth_deg_s, d.mean_estimate_deg_s, d.static_drift_deg_s
             );
         }

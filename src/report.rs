@@ -221,8 +221,9 @@ fn accuracy(
         let _ = write!(
             out,
             "<p>HDR's drift estimate −I differs from the true drift by {:.4} °/s (root mean \
-             square); the true drift averaged {:+.4} °/s and −I {:+.4} °/s, after the \
-             {:+.4} °/s measured while standing at the start was removed.</p>",
+             square); the true drift averaged {:+.4} °/s and −I {:+.4} °/s. The truth's drift \
+             while standing at the start ({:+.4} °/s), which the alignment removes, is taken \
+             off the true drift.</p>",
             d.rms_error_deg_s, d.mean_truth_deg_s, d.mean_estimate_deg_s, d.static_drift_deg_s
         );
     }
