@@ -4,24 +4,25 @@
 //!
 //! ```text
 //! cargo bench --bench process_file --no-run                 # prints the binary's path
-//! /usr/bin/time -f '%e s %M KB' BINARY [--read-ahead] INPUT TRACK.csv
+//! /usr/bin/time -f '%e s %M KB' BINARY [--same-thread] INPUT TRACK.csv
 //! ```
 //!
-//! `--read-ahead` reads and decodes the file on a second thread (`hdr::batch`). Without
-//! arguments (as `cargo bench` runs it) it simulates `benches/walks/walk_1h.toml` at 200 Hz
-//! into a temporary folder as MCAP and as CSV and times both ways for both.
+//! `process_file` reads and decodes the file on a second thread (`hdr::batch::with_read_ahead`);
+//! `--same-thread` reads it on the calling thread instead, sample by sample through
+//! `hdr::process::process`, to show what the read-ahead gains. Without arguments (as `cargo
+//! bench` runs it) it simulates `benches/walks/walk_1h.toml` at 200 Hz into a temporary
+//! folder as MCAP and as CSV and times both ways for both.
 
 mod common;
 
-use hdr::batch::process_file_read_ahead;
 use hdr::config::RunConfig;
-use hdr::process::{TrackCsvWriter, process_file};
+use hdr::process::{TrackCsvWriter, process, process_file, source_warnings, to_imu_sample};
 use hdr::simulate::{SampleFormat, write_walk};
 use std::io::{BufWriter, Write};
 use std::path::Path;
 use std::time::Instant;
 
-fn run(input: &Path, output: &Path, read_ahead: bool) -> hdr::Result<(u64, f64)> {
+fn run(input: &Path, output: &Path, same_thread: bool) -> hdr::Result<(u64, f64)> {
     let start = Instant::now();
     let config = RunConfig::default();
     let options = config.input.to_read_options()?;
@@ -31,8 +32,15 @@ fn run(input: &Path, output: &Path, read_ahead: bool) -> hdr::Result<(u64, f64)>
         TrackCsvWriter::new(BufWriter::new(file)).map_err(|e| hdr::Error::io(output, e))?;
     let mut write =
         |p: &hdr::pipeline::TrackPoint| writer.write(p).map_err(|e| hdr::Error::io(output, e));
-    let summary = if read_ahead {
-        process_file_read_ahead(input, &options, pipeline, &mut write, |_| {})?
+    let summary = if same_thread {
+        let mut source = hdr::nimu_io::open(input, &options)?;
+        let format = source.format().to_string();
+        let samples = source
+            .by_ref()
+            .map(|s| s.map(to_imu_sample).map_err(hdr::Error::from));
+        let mut summary = process(input, &format, samples, pipeline, &mut write, |_| {})?;
+        source_warnings(&source, &mut summary);
+        summary
     } else {
         process_file(input, &options, pipeline, &mut write, |_| {})?
     };
@@ -62,15 +70,15 @@ fn main() {
         .skip(1)
         .filter(|a| a != "--bench")
         .collect();
-    let read_ahead = args.iter().any(|a| a == "--read-ahead");
+    let same_thread = args.iter().any(|a| a == "--same-thread");
     let files: Vec<&String> = args.iter().filter(|a| !a.starts_with("--")).collect();
     if let [input, output] = files.as_slice() {
-        let label = if read_ahead {
-            "read-ahead"
+        let label = if same_thread {
+            "same thread"
         } else {
-            "process_file"
+            "process_file (read-ahead)"
         };
-        report(label, run(Path::new(input), Path::new(output), read_ahead));
+        report(label, run(Path::new(input), Path::new(output), same_thread));
         return;
     }
     let dir = tempfile::tempdir().unwrap_or_else(|e| panic!("{e}"));
@@ -79,9 +87,16 @@ fn main() {
         let sub = dir.path().join(format!("{format:?}"));
         let paths = write_walk(&walk, &sub, format, false).unwrap_or_else(|e| panic!("{e}"));
         let track = sub.join("track.csv");
-        for ahead in [false, true] {
-            let label = format!("{format:?}{}", if ahead { " read-ahead" } else { "" });
-            report(&label, run(&paths[0], &track, ahead));
+        for same_thread in [true, false] {
+            let how = if same_thread {
+                "same thread"
+            } else {
+                "read-ahead"
+            };
+            report(
+                &format!("{format:?} {how}"),
+                run(&paths[0], &track, same_thread),
+            );
         }
     }
 }

@@ -1,6 +1,6 @@
 //! Using the cores: several recordings processed at once ([`process_files_parallel`]), and one
 //! recording read and decoded on a thread of its own while the pipeline runs on the calling
-//! one ([`with_read_ahead`], [`process_file_read_ahead`]).
+//! one ([`with_read_ahead`], which [`crate::process::process_file`] uses).
 //!
 //! Both keep the streaming promise of DESIGN.md: memory does not grow with a walk's length.
 //! The read-ahead hands samples over in batches of [`READ_AHEAD_BATCH`] through a channel that
@@ -8,9 +8,6 @@
 //! flight whatever the file's length.
 
 use crate::error::Result;
-use crate::pipeline::{PipelineConfig, TrackPoint};
-use crate::process::Summary;
-use pdr_zupt::StanceDecision;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
@@ -108,20 +105,4 @@ where
             .unwrap_or_else(|p| std::panic::resume_unwind(p));
         (source, result)
     })
-}
-
-/// [`crate::process::process_file`], which reads and decodes on a second thread (see
-/// [`with_read_ahead`]); kept under this name for the benchmarks and tests that compare it.
-pub fn process_file_read_ahead<P, S>(
-    path: &Path,
-    options: &nimu_io::ReadOptions,
-    config: PipelineConfig,
-    on_point: P,
-    on_stance: S,
-) -> Result<Summary>
-where
-    P: FnMut(&TrackPoint) -> Result<()>,
-    S: FnMut(&StanceDecision),
-{
-    crate::process::process_file(path, options, config, on_point, on_stance)
 }

@@ -1,14 +1,14 @@
 //! `hdr::batch` (issue 7): several recordings in parallel give exactly the results of one
-//! after the other, in input order, an input's error stays its own; the read-ahead gives
-//! exactly `process_file`'s track and summary, and stops with its consumer.
+//! after the other, in input order, an input's error stays its own; `process_file`'s
+//! read-ahead gives exactly the track and summary of reading on the same thread, and stops
+//! with its consumer.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use hdr::batch::{
-    READ_AHEAD_BATCH, process_file_read_ahead, process_files_parallel, with_read_ahead,
-};
+use hdr::batch::{READ_AHEAD_BATCH, process_files_parallel, with_read_ahead};
 use hdr::config::RunConfig;
+use hdr::nimu_io;
 use hdr::pipeline::TrackPoint;
-use hdr::process::{Summary, process_file};
+use hdr::process::{Summary, process, process_file, source_warnings, to_imu_sample};
 use hdr::simulate::{SampleFormat, write_walk};
 use hdr::walk_sim::{SimConfig, simulate};
 use std::path::{Path, PathBuf};
@@ -93,26 +93,34 @@ fn the_work_runs_on_several_threads_at_once() {
     assert_eq!(got, inputs);
 }
 
+/// `process_file` reads and decodes on a second thread; the same file read on the calling
+/// thread, sample by sample, through `process`, gives the same summary and track.
 #[test]
-fn read_ahead_equals_process_file() {
+fn read_ahead_equals_reading_on_the_same_thread() {
     let dir = tempfile::tempdir().unwrap();
     for format in [SampleFormat::Csv, SampleFormat::Mcap] {
         let path = walk_file(dir.path(), 7, format);
-        let (summary, points) = run(&path).unwrap();
+        let (summary_ahead, ahead) = run(&path).unwrap();
         let config = RunConfig::default();
-        let mut ahead = Vec::new();
+        let mut source = nimu_io::open(&path, &config.input.to_read_options().unwrap()).unwrap();
+        let source_format = source.format().to_string();
+        let mut points = Vec::new();
         let mut decisions = 0u64;
-        let summary_ahead = process_file_read_ahead(
+        let mut summary = process(
             &path,
-            &config.input.to_read_options().unwrap(),
+            &source_format,
+            source
+                .by_ref()
+                .map(|s| s.map(to_imu_sample).map_err(hdr::Error::from)),
             config.pipeline().unwrap(),
             |p| {
-                ahead.push(*p);
+                points.push(*p);
                 Ok(())
             },
             |_| decisions += 1,
         )
         .unwrap();
+        source_warnings(&source, &mut summary);
         assert_eq!(summary, summary_ahead, "{format:?}");
         assert_eq!(points, ahead, "{format:?}");
         // Every sample crossed the channel: more than one batch of them.
